@@ -1,0 +1,35 @@
+# Test helpers. Every TEST_CASE becomes its own ctest entry through Catch2's catch_discover_tests,
+# so `ctest -R`, `ctest -L` and the summary speak of single cases, not of whole executables.
+
+if(NOT RAYLAB_BUILD_TESTS)
+  return()
+endif()
+
+# Catch.cmake (catch_discover_tests) ships beside Catch2Config.cmake in Debian's catch2 package.
+list(APPEND CMAKE_MODULE_PATH "${Catch2_DIR}")
+include(Catch)
+
+# One Catch2 main for every test executable (Catch2 v2 is header-only: the main is compiled once).
+add_library(raylab_catch_main STATIC "${CMAKE_CURRENT_LIST_DIR}/testing/catch_main.cpp")
+target_link_libraries(raylab_catch_main PUBLIC Catch2::Catch2)
+target_compile_features(raylab_catch_main PUBLIC cxx_std_17)
+
+# raylab_add_test(<name> SOURCES <file>... [LIBS <target>...] [LABELS <label>...])
+#   A Catch2 test executable, built into build/<preset>/bin and registered case by case.
+#   Test code may find its data through the RAYLAB_SOURCE_DIR macro (the source tree's root) and
+#   writes scratch files under the working directory, which is a per-executable folder in the
+#   build tree, so tests never write into the sources.
+function(raylab_add_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS;LABELS")
+  add_executable(${name} ${arg_SOURCES})
+  raylab_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE raylab_catch_main ${arg_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    RAYLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    RAYLAB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(workdir "${CMAKE_BINARY_DIR}/test-work/${name}")
+  file(MAKE_DIRECTORY "${workdir}")
+  catch_discover_tests(${name}
+    WORKING_DIRECTORY "${workdir}"
+    PROPERTIES LABELS "${arg_LABELS}")
+endfunction()
