@@ -1,34 +1,10 @@
 # Finds every third-party dependency. Each is a Debian 12 package; nothing is downloaded at build
 # time. A missing one stops CMake with the package to install (setup.sh installs them all).
 
-# raylab_require(<Package> DEBIAN <debian-package> [VERSION <v>] [TARGET <imported target>])
-#   find_package(<Package> CONFIG) and stop with the Debian package name when it is not there.
-function(raylab_require package)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "DEBIAN;VERSION;TARGET" "")
-  find_package(${package} ${arg_VERSION} CONFIG QUIET)
-  if(NOT ${package}_FOUND OR (arg_TARGET AND NOT TARGET ${arg_TARGET}))
-    message(FATAL_ERROR
-      "raylab needs ${package} ${arg_VERSION}, which CMake did not find.\n"
-      "Install it with:  sudo apt-get install --no-install-recommends ${arg_DEBIAN}\n"
-      "(or run ./setup.sh, which installs everything the build and the tests need).")
-  endif()
-  message(STATUS "raylab: ${package} ${${package}_VERSION} (Debian package ${arg_DEBIAN})")
-endfunction()
-
-# raylab_require_program(<VAR> <program> DEBIAN <debian-package>)
-#   find_program for a tool the tests use as an oracle; stops CMake when it is missing.
-function(raylab_require_program var program)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "DEBIAN" "")
-  find_program(${var} ${program})
-  if(NOT ${var})
-    message(FATAL_ERROR
-      "raylab's tests need the program '${program}', which CMake did not find.\n"
-      "Install it with:  sudo apt-get install --no-install-recommends ${arg_DEBIAN}\n"
-      "(or run ./setup.sh; or configure with -DRAYLAB_BUILD_TESTS=OFF to skip the tests).")
-  endif()
-endfunction()
+include(RaylabRequire)
 
 raylab_require(OpenImageIO   DEBIAN libopenimageio-dev VERSION 2.4 TARGET OpenImageIO::OpenImageIO)
+
 # Debian 12's OpenImageIO package names /usr/include/opencv4 among its include folders although it
 # does not depend on OpenCV, and CMake refuses a target with a missing include folder. raylab does
 # not use OpenCV, so drop include folders that do not exist instead of installing OpenCV.

@@ -33,3 +33,17 @@ function(raylab_add_test name)
     WORKING_DIRECTORY "${workdir}"
     PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
+
+# The build's own behaviour: a missing dependency stops CMake with the Debian package to install.
+add_test(NAME cmake.missing_dependency
+  COMMAND "${CMAKE_COMMAND}" -S "${PROJECT_SOURCE_DIR}/cmake/tests/missing_dependency"
+          -B "${CMAKE_BINARY_DIR}/test-work/missing_dependency")
+set_tests_properties(cmake.missing_dependency PROPERTIES
+  LABELS build
+  PASS_REGULAR_EXPRESSION "apt-get install --no-install-recommends[ \n]+libraylab-no-such-package-dev")
+
+# setup.sh is idempotent: on a machine it has set up (CI runs it first), it changes nothing.
+add_test(NAME setup.idempotent COMMAND "${PROJECT_SOURCE_DIR}/setup.sh")
+set_tests_properties(setup.idempotent PROPERTIES
+  LABELS build
+  PASS_REGULAR_EXPRESSION "nothing to do")
