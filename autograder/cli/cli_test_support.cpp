@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <iterator>
+#include <sstream>
 #include <stdexcept>
 
 extern char** environ;
@@ -15,8 +15,11 @@ namespace raylab::test {
 namespace {
 
 std::string slurp(const std::filesystem::path& path) {
+  // (Not through istreambuf_iterator: g++ 12 -O2 flags that with -Wnull-dereference.)
   std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::ostringstream content;
+  content << in.rdbuf();
+  return content.str();
 }
 
 }  // namespace
