@@ -1,35 +1,50 @@
-# The framework: the library every assignment links. Color, Pixel, Image, PPM and other image I/O.
-# (Scene loading, the camera, the renderer and the probe harness join it with the course issue.)
+# The framework: the library every assignment links. In two parts, because linking OpenImageIO
+# costs every process about 0.5 s at start-up (its dependencies' initialisers), which a test
+# suite of hundreds of processes and a grader running thousands of probes should not pay:
+#
+#   raylab::core       Color, Pixel, Image, PPM, file I/O, NotImplemented, the geometry types'
+#                      framework-owned parts; no OpenImageIO
+#   raylab::framework  core + every other image format through OpenImageIO (image_file.h)
+# (Scene loading, the camera and the renderer are in their own section below.)
 
-add_library(raylab_framework
+add_library(raylab_core
   src/file_io.cpp
   src/image.cpp
-  src/image_file.cpp
+  src/not_implemented.cpp
   src/pixel.cpp
-  src/ppm.cpp)
-add_library(raylab::framework ALIAS raylab_framework)
-raylab_target_defaults(raylab_framework)
-target_include_directories(raylab_framework PUBLIC
+  src/ppm.cpp
+  src/sphere.cpp)
+add_library(raylab::core ALIAS raylab_core)
+raylab_target_defaults(raylab_core)
+target_include_directories(raylab_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Its numbers are compared with reference images: no FMA contraction (see cmake/RaylabFlags.cmake).
+target_link_libraries(raylab_core PUBLIC raylab::numerics)
+
+add_library(raylab_framework
+  src/image_file.cpp)
+add_library(raylab::framework ALIAS raylab_framework)
+raylab_target_defaults(raylab_framework)
 target_link_libraries(raylab_framework
-  PUBLIC raylab::numerics OpenImageIO::OpenImageIO
-  PRIVATE fmt::fmt)
+  PUBLIC raylab::core OpenImageIO::OpenImageIO)
 
 if(RAYLAB_BUILD_TESTS)
-  raylab_add_test(framework_tests
+  raylab_add_test(core_tests
     SOURCES
       src/color_test.cpp
       src/file_io_test.cpp
-      src/image_file_test.cpp
       src/image_test.cpp
       src/pixel_test.cpp
       src/ppm_test.cpp
       src/ppm_netpbm_test.cpp
       fuzz/ppm_regressions_test.cpp
+    LIBS raylab::core
+    LABELS framework)
+  raylab_add_test(image_file_tests
+    SOURCES src/image_file_test.cpp
     LIBS raylab::framework
     LABELS framework)
-  target_compile_definitions(framework_tests PRIVATE
+  target_compile_definitions(core_tests PRIVATE
     RAYLAB_FUZZ_REGRESSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions"
     RAYLAB_FUZZ_CORPUS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus")
 
