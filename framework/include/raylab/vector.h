@@ -1,0 +1,57 @@
+#pragma once
+/// \file
+/// \brief Vector: a direction and a length in 3D, in `double` (lecture slides 3–5).
+
+namespace raylab {
+
+/**
+ * \brief A displacement in 3D: how far and in which direction, with no position.
+ *
+ * Vectors and \ref Point "Points" are different types on purpose. A point is a place; a vector
+ * is the difference between two places. Subtracting two points gives a vector, adding a vector
+ * to a point gives a point, and adding two points means nothing (which point is the "sum" of
+ * Paris and Rome?), so it does not compile. The compiler then catches mistakes of kind that
+ * would otherwise be silent wrong pictures. (They also transform differently: moving a scene
+ * moves its points but not its directions.)
+ *
+ * Every operation below is written by students in `assignments/a1-vectors/vector.cpp`.
+ * Dot and cross products are free functions, `dot(a, b)` and `cross(a, b)`, not operators:
+ * slide 3 warns that overloading `^` or `*` for them gives surprising precedence and code nobody
+ * can read.
+ */
+struct Vector {
+  double x = 0.0;  ///< x component
+  double y = 0.0;  ///< y component (world y points up)
+  double z = 0.0;  ///< z component
+};
+
+/// a + b, component by component (slide 3's review of vector spaces).
+Vector operator+(const Vector& a, const Vector& b);
+/// a − b, component by component.
+Vector operator-(const Vector& a, const Vector& b);
+/// −v: the same length, the opposite direction.
+Vector operator-(const Vector& v);
+/// v scaled by \p s.
+Vector operator*(const Vector& v, double s);
+/// v scaled by \p s; the same as `v * s`.
+Vector operator*(double s, const Vector& v);
+/// v divided by \p s (s = 0 gives infinities or NaN, as IEEE division does).
+Vector operator/(const Vector& v, double s);
+
+/// The dot product a·b = ax·bx + ay·by + az·bz (slide 3).
+double dot(const Vector& a, const Vector& b);
+/// The cross product a × b, perpendicular to both, by the right-hand rule (slide 3).
+Vector cross(const Vector& a, const Vector& b);
+/// The squared length v·v: cheaper than \ref length and often all that is needed (slide 4).
+double length2(const Vector& v);
+/// The length √(v·v) (slide 4).
+double length(const Vector& v);
+/**
+ * \brief v scaled to length 1, pointing the same way (slide 4).
+ *
+ * The zero vector has no direction: normalizing it divides by zero and gives NaN components,
+ * which the renderer shows as marker-coloured pixels instead of hiding the bug.
+ */
+Vector normalize(const Vector& v);
+
+}  // namespace raylab
