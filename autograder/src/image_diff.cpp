@@ -187,11 +187,16 @@ Evaluation evaluate(const OIIO::ImageBuf& reference, const OIIO::ImageBuf& candi
   result.too_many_differing = fraction > policy.max_differing_fraction;
   const IBA::PixelStats stats =
       IBA::computePixelStats(checked(IBA::sub(candidate, reference), "sub"));
+  // Sums of float differences of k/255 values land a hair above or below a whole level, so a
+  // mean of exactly the limit (say, every pixel one level brighter) would match or not by
+  // rounding. A thousandth of a level of slack makes "at most the limit" hold as written.
+  constexpr double mean_rounding_slack = 1e-3 / 255.0;
   bool means_ok = true;
   for (std::size_t c = 0; c < result.mean.size(); ++c) {
     result.mean[c] = stats.sum.at(c) / static_cast<double>(pixel_count);
-    result.mean_too_large[c] =
-        std::abs(result.mean[c]) > static_cast<double>(policy.max_mean_signed_difference);
+    result.mean_too_large[c] = std::abs(result.mean[c]) >
+                               static_cast<double>(policy.max_mean_signed_difference) +
+                                   mean_rounding_slack;
     means_ok = means_ok && !result.mean_too_large[c];
   }
   result.match = !result.too_many_differing && means_ok;

@@ -255,6 +255,23 @@ TEST_CASE("an exposure shift of +2 levels everywhere differs through the mean ru
   CHECK(*report.psnr_db == Approx(20.0 * std::log10(255.0 / 2.0)).margin(0.01));
 }
 
+TEST_CASE("a shift of exactly the mean limit, 1 level everywhere, still matches",
+          "[autograder][diff]") {
+  const OIIO::ImageBuf reference = asymmetric_image();
+  for (const double shift : {1.0, -1.0}) {
+    const OIIO::ImageBuf candidate = make_image(side, side, [shift](int x, int y) {
+      Levels colour = asymmetric(x, y);
+      for (double& value : colour) {
+        value += shift;
+      }
+      return colour;
+    });
+    const DiffReport report = compare_images(reference, candidate);
+    INFO("shift " << shift);
+    CHECK(report.match);
+  }
+}
+
 TEST_CASE("an upside-down image differs and the hint says so", "[autograder][diff]") {
   const OIIO::ImageBuf reference = asymmetric_image();
   const OIIO::ImageBuf candidate =
