@@ -42,4 +42,7 @@ include(RaylabFlags)
 include(RaylabTesting)
 
 add_subdirectory(framework)
+include(RaylabAssignment)
+add_subdirectory(assignments)
+add_subdirectory(framework/tools)  # raylab-render and the renderer's tests: they link the units
 add_subdirectory(autograder)

@@ -14,13 +14,16 @@ add_library(raylab_catch_main STATIC "${CMAKE_CURRENT_LIST_DIR}/testing/catch_ma
 target_link_libraries(raylab_catch_main PUBLIC Catch2::Catch2)
 target_compile_features(raylab_catch_main PUBLIC cxx_std_17)
 
-# raylab_add_test(<name> SOURCES <file>... [LIBS <target>...] [LABELS <label>...])
+# raylab_add_test(<name> SOURCES <file>... [LIBS <target>...] [LABELS <label>])
 #   A Catch2 test executable, built into build/<preset>/bin and registered case by case.
+#   Every case gets the one label (ctest -L <label>); Catch2 tags select within an executable.
 #   Test code may find its data through the RAYLAB_SOURCE_DIR macro (the source tree's root) and
 #   writes scratch files under the working directory, which is a per-executable folder in the
 #   build tree, so tests never write into the sources.
 function(raylab_add_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS;LABELS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "LABELS" "SOURCES;LIBS")
+  # One label only: catch_discover_tests flattens PROPERTIES into one list, so a second label
+  # would be read as a property name and silently lost.
   add_executable(${name} ${arg_SOURCES})
   raylab_target_defaults(${name})
   target_link_libraries(${name} PRIVATE raylab_catch_main ${arg_LIBS})

@@ -60,3 +60,26 @@ endif()
 if(RAYLAB_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# --- Scenes and the renderer ---------------------------------------------------------------------
+# raylab_renderer    scene files (TOML), the camera, the renderer, traces and render statistics.
+#                    It calls the student units (Vector, Sphere::intersect, ...) but links no units
+#                    library itself: an executable links it together with one flavour of the units.
+# The command raylab-render and the renderer's tests link the units, which exist only once
+# assignments/ is configured: they live in framework/tools/CMakeLists.txt, which the top-level
+# CMakeLists.txt adds after assignments/.
+find_package(Threads REQUIRED)
+
+add_library(raylab_renderer
+  src/camera.cpp
+  src/needs.cpp
+  src/render.cpp
+  src/render_stats.cpp
+  src/scene.cpp
+  src/surface.cpp
+  src/trace.cpp)
+add_library(raylab::renderer ALIAS raylab_renderer)
+raylab_target_defaults(raylab_renderer)
+target_link_libraries(raylab_renderer
+  PUBLIC raylab::framework raylab::numerics nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt)

@@ -61,7 +61,8 @@ class Plane {
    *
    * \return t when it lies strictly between \p tmin and \p tmax; no value when the ray is
    *     parallel to the plane (see \ref parallel_tolerance), when it lies in the plane, or when t
-   *     is outside (tmin, tmax) — for example a plane behind the ray, with tmin = 0.
+   *     is outside (tmin, tmax) — for example a plane behind the ray, with tmin = 0. A NaN in
+   *     the ray, \p tmin or \p tmax never gives a hit.
    */
   std::optional<double> intersect(const Ray& ray, double tmin, double tmax) const;
 

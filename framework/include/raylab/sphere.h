@@ -42,6 +42,10 @@ class Sphere {
    * OzVz), not 2(Vx + Vy + Vz)), which only looks right for a sphere at the origin seen from
    * the origin; and slide 34 writes O = tV − C where it means O + tV − C.
    *
+   * A ray with a zero direction, or with a NaN or infinite component, and a NaN \p tmin or
+   * \p tmax never give a hit: write the interval test as `tmin < t && t < tmax`, which is false
+   * for a NaN t.
+   *
    * \return t, or no value for a miss.
    */
   std::optional<double> intersect(const Ray& ray, double tmin, double tmax) const;

@@ -42,15 +42,29 @@ Vector operator/(const Vector& v, double s);
 double dot(const Vector& a, const Vector& b);
 /// The cross product a × b, perpendicular to both, by the right-hand rule (slide 3).
 Vector cross(const Vector& a, const Vector& b);
-/// The squared length v·v: cheaper than \ref length and often all that is needed (slide 4).
+/**
+ * \brief The squared length v·v: cheaper than \ref length and often all that is needed (slide 4).
+ *
+ * It overflows to infinity once a component exceeds about 1.3e154 (its square is beyond the
+ * largest double), and underflows to 0 below about 1e-162.
+ */
 double length2(const Vector& v);
-/// The length √(v·v) (slide 4).
+/**
+ * \brief The length √(v·v) (slide 4), without overflow or underflow on the way.
+ *
+ * The result is accurate whenever it is itself a representable double: (1e200, 0, 0) has length
+ * 1e200 and (1e-200, 0, 0) has length 1e-200, although their \ref length2 is infinity and 0.
+ * Squaring the components first, as √(length2(v)) does, would lose both; `std::hypot(x, y, z)`
+ * (C++17, `<cmath>`) scales before it squares.
+ */
 double length(const Vector& v);
 /**
- * \brief v scaled to length 1, pointing the same way (slide 4).
+ * \brief v scaled to length 1, pointing the same way (slide 4): v / \ref length "length(v)".
  *
- * The zero vector has no direction: normalizing it divides by zero and gives NaN components,
- * which the renderer shows as marker-coloured pixels instead of hiding the bug.
+ * Very long and very short vectors normalize as well as ordinary ones, since \ref length does
+ * not overflow or underflow. The zero vector has no direction: normalizing it divides 0 by 0
+ * and gives NaN components, which the renderer shows as marker-coloured pixels instead of
+ * hiding the bug.
  */
 Vector normalize(const Vector& v);
 
