@@ -14,7 +14,8 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 set(RAYLAB_FLAVOR "solution" CACHE STRING
   "Which bodies the student-facing units get: 'student' (stubs that throw NotImplemented) or 'solution' (the instructors' code)")
 set_property(CACHE RAYLAB_FLAVOR PROPERTY STRINGS student solution)
-option(RAYLAB_BUILD_TESTS "Build the Catch2 tests and register them with ctest" ON)
+option(RAYLAB_BUILD_TESTS "Build the assignments' public tests (what students run) and register them with ctest" ON)
+option(RAYLAB_DEVELOPER_TESTS "Also build the tests of the framework, the renderer and the autograder (the dev preset)" OFF)
 option(RAYLAB_WARNINGS_AS_ERRORS "Turn every compiler warning of raylab's own code into an error" OFF)
 option(RAYLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAYLAB_FUZZ "Build the libFuzzer targets (needs clang) and register bounded fuzz runs with ctest" OFF)
@@ -33,7 +34,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-if(RAYLAB_BUILD_TESTS OR RAYLAB_FUZZ)
+if(RAYLAB_BUILD_TESTS OR RAYLAB_DEVELOPER_TESTS OR RAYLAB_FUZZ)
   enable_testing()
 endif()
 
@@ -45,4 +46,4 @@ add_subdirectory(framework)
 include(RaylabAssignment)
 add_subdirectory(assignments)
 add_subdirectory(framework/tools)  # raylab-render and the renderer's tests: they link the units
-add_subdirectory(autograder)
+add_subdirectory(autograder)       # after assignments/: its tests read the units' registry

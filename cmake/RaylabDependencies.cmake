@@ -25,8 +25,10 @@ raylab_require(CLI11         DEBIAN libcli11-dev       TARGET CLI11::CLI11)
 raylab_require(nlohmann_json DEBIAN nlohmann-json3-dev TARGET nlohmann_json::nlohmann_json)
 raylab_require(tomlplusplus  DEBIAN libtomlplusplus-dev TARGET tomlplusplus::tomlplusplus)
 
-if(RAYLAB_BUILD_TESTS)
+if(RAYLAB_BUILD_TESTS OR RAYLAB_DEVELOPER_TESTS)
   raylab_require(Catch2 DEBIAN catch2 VERSION 2 TARGET Catch2::Catch2)
+endif()
+if(RAYLAB_DEVELOPER_TESTS)
   # netpbm is the independent oracle for image files: the tests compare our PPM reader and
   # writer with what netpbm's own tools write and accept.
   foreach(tool ppmmake pamtable pnmtoplainpnm pamdepth pnmcat pamvalidate pnmflip)

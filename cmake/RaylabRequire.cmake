@@ -28,6 +28,6 @@ function(raylab_require_program var program)
     message(FATAL_ERROR
       "raylab's tests need the program '${program}', which CMake did not find.\n"
       "Install it with:  sudo apt-get install --no-install-recommends ${arg_DEBIAN}\n"
-      "(or run ./setup.sh; or configure with -DRAYLAB_BUILD_TESTS=OFF to skip the tests).")
+      "(or run ./setup.sh; or configure with -DRAYLAB_DEVELOPER_TESTS=OFF to skip the developer tests).")
   endif()
 endfunction()

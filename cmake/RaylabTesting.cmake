@@ -1,7 +1,7 @@
 # Test helpers. Every TEST_CASE becomes its own ctest entry through Catch2's catch_discover_tests,
 # so `ctest -R`, `ctest -L` and the summary speak of single cases, not of whole executables.
 
-if(NOT RAYLAB_BUILD_TESTS)
+if(NOT RAYLAB_BUILD_TESTS AND NOT RAYLAB_DEVELOPER_TESTS)
   return()
 endif()
 
@@ -36,6 +36,10 @@ function(raylab_add_test name)
     WORKING_DIRECTORY "${workdir}"
     PROPERTIES LABELS "${arg_LABELS}")
 endfunction()
+
+if(NOT RAYLAB_DEVELOPER_TESTS)
+  return()
+endif()
 
 # The build's own behaviour: a missing dependency stops CMake with the Debian package to install.
 add_test(NAME cmake.missing_dependency

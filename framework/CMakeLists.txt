@@ -5,9 +5,12 @@
 #   raylab::core       Color, Pixel, Image, PPM, file I/O, NotImplemented, the geometry types'
 #                      framework-owned parts; no OpenImageIO
 #   raylab::framework  core + every other image format through OpenImageIO (image_file.h)
+#   raylab::toml       the strict TOML table reader every course file shares (toml_reader.h):
+#                      scenes here, assignment manifests in the autograder
 # (Scene loading, the camera and the renderer are in their own section below.)
 
 add_library(raylab_core
+  src/config_error.cpp
   src/file_io.cpp
   src/image.cpp
   src/not_implemented.cpp
@@ -28,7 +31,15 @@ raylab_target_defaults(raylab_framework)
 target_link_libraries(raylab_framework
   PUBLIC raylab::core OpenImageIO::OpenImageIO)
 
-if(RAYLAB_BUILD_TESTS)
+add_library(raylab_toml
+  src/toml_reader.cpp)
+add_library(raylab::toml ALIAS raylab_toml)
+raylab_target_defaults(raylab_toml)
+target_link_libraries(raylab_toml
+  PUBLIC raylab::core tomlplusplus::tomlplusplus
+  PRIVATE fmt::fmt)
+
+if(RAYLAB_DEVELOPER_TESTS)
   raylab_add_test(core_tests
     SOURCES
       src/color_test.cpp
@@ -39,6 +50,10 @@ if(RAYLAB_BUILD_TESTS)
       src/ppm_netpbm_test.cpp
       fuzz/ppm_regressions_test.cpp
     LIBS raylab::core
+    LABELS framework)
+  raylab_add_test(toml_tests
+    SOURCES src/toml_reader_test.cpp
+    LIBS raylab::toml
     LABELS framework)
   raylab_add_test(image_file_tests
     SOURCES src/image_file_test.cpp
@@ -82,4 +97,4 @@ add_library(raylab::renderer ALIAS raylab_renderer)
 raylab_target_defaults(raylab_renderer)
 target_link_libraries(raylab_renderer
   PUBLIC raylab::framework raylab::numerics nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+  PRIVATE raylab::toml fmt::fmt)

@@ -22,4 +22,10 @@ void add_convert_command(CLI::App& app, int& exit_code);
 /// `raylab diff REFERENCE CANDIDATE [--heatmap F] [--mask F] [--json]`: the grading comparison.
 void add_diff_command(CLI::App& app, int& exit_code);
 
+/// `raylab refs [--check]`: render the reference images from the solutions, or verify them.
+void add_refs_command(CLI::App& app, int& exit_code);
+
+/// `raylab handout OUTDIR`: the students' tree, leak-checked.
+void add_handout_command(CLI::App& app, int& exit_code);
+
 }  // namespace raylab::cli

@@ -15,7 +15,7 @@ using raylab::test::run_raylab;
 
 namespace {
 
-const fs::path samples = fs::path(RAYLAB_SOURCE_DIR) / "autograder/examples/samples";
+const fs::path samples = fs::path(RAYLAB_SOURCE_DIR) / "autograder/demo/samples";
 
 }  // namespace
 

@@ -11,8 +11,9 @@
 int main(int argc, char** argv) {
   using namespace raylab::cli;
   CLI::App app{
-      "raylab: the course kit's trusted tool. It converts and compares images today; grading,\n"
-      "checking, handouts, reference images and stability reports join it as the course grows.\n"
+      "raylab: the course kit's trusted tool. It converts and compares images, renders and\n"
+      "checks the reference images, and writes the students' handout; grading, checking and\n"
+      "stability reports join it as the course grows.\n"
       "Run 'raylab COMMAND --help' for the details of a command."};
   app.name("raylab");
   app.set_version_flag("--version", std::string("raylab ") + RAYLAB_VERSION);
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
   int exit_code = exit_ok;
   add_convert_command(app, exit_code);
   add_diff_command(app, exit_code);
+  add_refs_command(app, exit_code);
+  add_handout_command(app, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -4,17 +4,16 @@
 
 #include "raylab/scene.h"
 
-#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <optional>
 #include <utility>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "raylab/file_io.h"
 #include "raylab/image_error.h"
+#include "raylab/toml_reader.h"
 
 namespace raylab {
 
@@ -29,12 +28,6 @@ const char* to_string(Shading shading) {
   return "unknown";
 }
 
-SceneError::SceneError(std::string file, SourceLocation where, std::string problem)
-    : std::runtime_error(fmt::format("{}:{}:{}: {}", file, where.line, where.column, problem)),
-      file_(std::move(file)),
-      where_(where),
-      problem_(std::move(problem)) {}
-
 namespace {
 
 /// How close to parallel `up` and the view direction may be: |up × view| ≤ this × |up| |view|
@@ -42,239 +35,43 @@ namespace {
 /// (cross(up, w), normalized) would be all rounding error.
 constexpr double parallel_up_tolerance = 1e-9;
 
-/// The largest edit distance at which an unknown key is taken for a typo of a known one.
-constexpr std::size_t max_suggestion_distance = 2;
-
 /// The shading modes as a scene file spells them.
 constexpr std::pair<const char*, Shading> shading_names[] = {
     {"direction", Shading::direction}, {"mask", Shading::mask},   {"depth", Shading::depth},
     {"normal", Shading::normal},       {"flat", Shading::flat}};
 
-SourceLocation location_of(const toml::source_region& region) {
-  SourceLocation where{static_cast<int>(region.begin.line), static_cast<int>(region.begin.column)};
-  if (where.line < 1 || where.column < 1) {
-    where = {1, 1};  // the root table has no region of its own: point at the file's start
-  }
-  return where;
+// The value shapes only scenes have, on top of the shared reader (raylab/toml_reader.h).
+
+/// A required [x, y, z] point.
+Point required_point(const TomlTableReader& table, const char* key) {
+  const auto v = table.numbers(table.require(key, "a point [x, y, z]"), key, 3, "[x, y, z]");
+  return {v[0], v[1], v[2]};
 }
 
-/// Levenshtein distance, for "did you mean" suggestions.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      const std::size_t substitution = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitution});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
+/// A required [x, y, z] vector.
+Vector required_vector(const TomlTableReader& table, const char* key) {
+  const auto v = table.numbers(table.require(key, "a vector [x, y, z]"), key, 3, "[x, y, z]");
+  return {v[0], v[1], v[2]};
 }
 
-/// The known name closest to \p name, if one is close enough to be a typo.
-std::optional<std::string> closest(std::string_view name, std::initializer_list<const char*> known) {
-  std::optional<std::string> best;
-  std::size_t best_distance = max_suggestion_distance + 1;
-  for (const char* candidate : known) {
-    const std::size_t distance = edit_distance(name, candidate);
-    if (distance < best_distance) {
-      best_distance = distance;
-      best = candidate;
+/// An optional [r, g, b] colour with channels in 0..1; \p fallback when absent.
+Color optional_color(const TomlTableReader& table, const char* key, Color fallback) {
+  const toml::node* node = table.find(key);
+  if (node == nullptr) return fallback;
+  const auto v = table.numbers(*node, key, 3, "[r, g, b]");
+  for (double channel : v) {
+    if (channel < 0.0 || channel > 1.0) {
+      table.fail_at(node->source(), fmt::format("{} {} must have channels from 0 to 1, found {}",
+                                                table.context(), key, channel));
     }
   }
-  return best;
+  return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
 }
 
-/// "a string", "an integer", ...: what a node is, for "expected X, found Y".
-std::string describe_type(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return fmt::format("the string \"{}\"", *node.value<std::string>());
-    case toml::node_type::integer: return fmt::format("the integer {}", *node.value<std::int64_t>());
-    case toml::node_type::floating_point: return fmt::format("the number {}", *node.value<double>());
-    case toml::node_type::boolean: return *node.value<bool>() ? "true" : "false";
-    case toml::node_type::date: return "a date";
-    case toml::node_type::time: return "a time";
-    case toml::node_type::date_time: return "a date-time";
-    case toml::node_type::none: break;
-  }
-  return "nothing";
+/// An image dimension, 1..max_image_size.
+int required_image_size(const TomlTableReader& table, const char* key) {
+  return static_cast<int>(table.required_integer(key, 1, max_image_size));
 }
-
-/// Reads one TOML table of a scene: its known keys, typed values, and errors that point at the
-/// offending text. \p context names the table in messages, e.g. "[camera]" or "[[spheres]] #2".
-class TableReader {
- public:
-  TableReader(const std::string& file, const toml::table& table, std::string context)
-      : file_(file), table_(table), context_(std::move(context)) {}
-
-  /// Refuses any key that is not in \p known, suggesting the closest known one.
-  void allow_only(std::initializer_list<const char*> known) const {
-    for (auto&& [key, node] : table_) {
-      const bool is_known = std::any_of(known.begin(), known.end(),
-                                        [&](const char* k) { return key.str() == k; });
-      if (is_known) continue;
-      std::string problem = fmt::format("unknown key '{}' in {}", key.str(), context_);
-      if (const auto suggestion = closest(key.str(), known)) {
-        problem += fmt::format("; did you mean '{}'?", *suggestion);
-      } else {
-        problem += "; the keys allowed here are";
-        const char* separator = " ";
-        for (const char* k : known) {
-          problem += fmt::format("{}'{}'", separator, k);
-          separator = ", ";
-        }
-      }
-      fail_at(key.source(), problem);
-    }
-  }
-
-  /// The node at \p key, or nullptr.
-  const toml::node* find(const char* key) const { return table_.get(key); }
-
-  /// The node at \p key; a missing key is an error saying what it should hold.
-  const toml::node& require(const char* key, const char* expected) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) {
-      fail_at(table_.source(), fmt::format("{} is missing '{}' ({})", context_, key, expected));
-    }
-    return *node;
-  }
-
-  /// A finite number (integer or float) at \p node.
-  double number(const toml::node& node, const char* key) const {
-    if (const auto* integer = node.as_integer()) {
-      return static_cast<double>(integer->get());
-    }
-    if (const auto* floating = node.as_floating_point()) {
-      if (!std::isfinite(floating->get())) {
-        fail_at(node.source(), fmt::format("{} {} must be a finite number, found {}", context_,
-                                           key, describe_type(node)));
-      }
-      return floating->get();
-    }
-    fail_at(node.source(),
-            fmt::format("{} {} must be a number, found {}", context_, key, describe_type(node)));
-  }
-
-  /// A required finite number.
-  double required_number(const char* key, const char* expected) const {
-    return number(require(key, expected), key);
-  }
-
-  /// A required integer in [low, high].
-  int required_integer(const char* key, std::int64_t low, std::int64_t high) const {
-    const std::string expected = fmt::format("an integer from {} to {}", low, high);
-    const toml::node& node = require(key, expected.c_str());
-    const auto* integer = node.as_integer();
-    if (integer == nullptr) {
-      fail_at(node.source(), fmt::format("{} {} must be {}, found {}", context_, key, expected,
-                                         describe_type(node)));
-    }
-    if (integer->get() < low || integer->get() > high) {
-      fail_at(node.source(), fmt::format("{} {} must be {}, found {}", context_, key, expected,
-                                         integer->get()));
-    }
-    return static_cast<int>(integer->get());
-  }
-
-  /// A required string.
-  std::string required_string(const char* key, const char* expected) const {
-    const toml::node& node = require(key, expected);
-    const auto* text = node.as_string();
-    if (text == nullptr) {
-      fail_at(node.source(), fmt::format("{} {} must be {}, found {}", context_, key, expected,
-                                         describe_type(node)));
-    }
-    return text->get();
-  }
-
-  /// An array of exactly \p count finite numbers at \p node; \p shape describes it, "[x, y, z]".
-  std::vector<double> numbers(const toml::node& node, const char* key, std::size_t count,
-                              const char* shape) const {
-    const auto* array = node.as_array();
-    if (array == nullptr || array->size() != count) {
-      const std::string found = array == nullptr
-                                    ? describe_type(node)
-                                    : fmt::format("an array of {} values", array->size());
-      fail_at(node.source(), fmt::format("{} {} must be an array of {} numbers {}, found {}",
-                                         context_, key, count, shape, found));
-    }
-    std::vector<double> values;
-    for (const toml::node& element : *array) {
-      values.push_back(number(element, key));
-    }
-    return values;
-  }
-
-  /// A required [x, y, z] point.
-  Point required_point(const char* key) const {
-    const auto v = numbers(require(key, "a point [x, y, z]"), key, 3, "[x, y, z]");
-    return {v[0], v[1], v[2]};
-  }
-
-  /// A required [x, y, z] vector.
-  Vector required_vector(const char* key) const {
-    const auto v = numbers(require(key, "a vector [x, y, z]"), key, 3, "[x, y, z]");
-    return {v[0], v[1], v[2]};
-  }
-
-  /// An optional [r, g, b] colour with channels in 0..1; \p fallback when absent.
-  Color optional_color(const char* key, Color fallback) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return fallback;
-    const auto v = numbers(*node, key, 3, "[r, g, b]");
-    for (double channel : v) {
-      if (channel < 0.0 || channel > 1.0) {
-        fail_at(node->source(), fmt::format("{} {} must have channels from 0 to 1, found {}",
-                                            context_, key, channel));
-      }
-    }
-    return {static_cast<float>(v[0]), static_cast<float>(v[1]), static_cast<float>(v[2])};
-  }
-
-  /// The optional sub-table at \p key, or nullptr; anything else there is an error.
-  const toml::table* optional_table(const char* key) const {
-    const toml::node* node = find(key);
-    if (node == nullptr) return nullptr;
-    const auto* table = node->as_table();
-    if (table == nullptr) {
-      fail_at(node->source(), fmt::format("'{}' must be a table ([{}]), found {}", key, key,
-                                          describe_type(*node)));
-    }
-    return table;
-  }
-
-  /// The required sub-table at \p key.
-  const toml::table& required_table(const char* key, const char* expected) const {
-    require(key, expected);
-    return *optional_table(key);
-  }
-
-  /// Where this table starts.
-  SourceLocation where() const { return location_of(table_.source()); }
-
-  /// Throws a SceneError at \p region.
-  [[noreturn]] void fail_at(const toml::source_region& region, const std::string& problem) const {
-    throw SceneError(file_, location_of(region), problem);
-  }
-
-  /// Throws a SceneError at the node of \p key (or the table when the key is absent).
-  [[noreturn]] void fail_at_key(const char* key, const std::string& problem) const {
-    const toml::node* node = find(key);
-    fail_at(node != nullptr ? node->source() : table_.source(), problem);
-  }
-
- private:
-  const std::string& file_;
-  const toml::table& table_;
-  std::string context_;
-};
 
 // The loader's own vector arithmetic, for checks that must not depend on student code.
 double own_dot(const Vector& a, const Vector& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -306,16 +103,12 @@ class SceneReader {
     Scene scene;
     scene.file = file_;
     scene.shading = read_shading();
-    scene.background = root_.optional_color("background", Color{0.0f, 0.0f, 0.0f});
+    scene.background = optional_color(root_, "background", Color{0.0f, 0.0f, 0.0f});
     scene.image = read_image();
     scene.camera = read_camera();
     read_depth(scene);
-    scene.spheres = read_list<SceneSphere>("spheres", "[[spheres]]", [&](const TableReader& t) {
-      return read_sphere(t);
-    });
-    scene.planes = read_list<ScenePlane>("planes", "[[planes]]", [&](const TableReader& t) {
-      return read_plane(t);
-    });
+    scene.spheres = root_.read_list<SceneSphere>("spheres", "[[spheres]]", read_sphere);
+    scene.planes = root_.read_list<ScenePlane>("planes", "[[planes]]", read_plane);
     if (scene.shading == Shading::direction && (!scene.spheres.empty() || !scene.planes.empty())) {
       root_.fail_at_key(!scene.spheres.empty() ? "spheres" : "planes",
                         "shading \"direction\" shows the camera's ray directions only and takes "
@@ -340,22 +133,21 @@ class SceneReader {
   }
 
   ImageSettings read_image() const {
-    const TableReader image(file_, root_.required_table("image", "a table [image] with width and height"),
-                            "[image]");
+    const TomlTableReader image(
+        file_, root_.required_table("image", "a table [image] with width and height"), "[image]");
     image.allow_only(image_keys);
-    return {image.required_integer("width", 1, max_image_size),
-            image.required_integer("height", 1, max_image_size)};
+    return {required_image_size(image, "width"), required_image_size(image, "height")};
   }
 
   CameraSettings read_camera() const {
-    const TableReader camera(
+    const TomlTableReader camera(
         file_, root_.required_table("camera", "a table [camera] with eye, look_at, up and fov"),
         "[camera]");
     camera.allow_only(camera_keys);
     CameraSettings settings;
-    settings.eye = camera.required_point("eye");
-    settings.look_at = camera.required_point("look_at");
-    settings.up = camera.required_vector("up");
+    settings.eye = required_point(camera, "eye");
+    settings.look_at = required_point(camera, "look_at");
+    settings.up = required_vector(camera, "up");
     settings.fov_degrees = camera.required_number("fov", "the vertical field of view in degrees");
 
     if (!(settings.fov_degrees > 0.0 && settings.fov_degrees < 180.0)) {
@@ -396,7 +188,7 @@ class SceneReader {
       root_.fail_at_key("shading", "shading = \"depth\" needs a table [depth] with near and far "
                                    "(the distances shown white and black)");
     }
-    const TableReader depth(file_, *table, "[depth]");
+    const TomlTableReader depth(file_, *table, "[depth]");
     depth.allow_only(depth_keys);
     scene.depth.near_distance = depth.required_number("near", "the distance shown white, >= 0");
     scene.depth.far_distance = depth.required_number("far", "the distance shown black, > near");
@@ -411,45 +203,21 @@ class SceneReader {
     }
   }
 
-  /// An array of tables (`[[key]]`), each read by \p read_entry.
-  template <typename Entry, typename ReadEntry>
-  std::vector<Entry> read_list(const char* key, const char* header, ReadEntry read_entry) const {
-    std::vector<Entry> entries;
-    const toml::node* node = root_.find(key);
-    if (node == nullptr) return entries;
-    const auto* array = node->as_array();
-    if (array == nullptr) {
-      root_.fail_at_key(key, fmt::format("'{}' must be a list of tables, written {} (one per "
-                                         "object), found {}",
-                                         key, header, describe_type(*node)));
-    }
-    for (std::size_t i = 0; i < array->size(); ++i) {
-      const toml::node& element = *array->get(i);
-      const auto* table = element.as_table();
-      if (table == nullptr) {
-        root_.fail_at(element.source(), fmt::format("each entry of '{}' must be a table, found {}",
-                                                    key, describe_type(element)));
-      }
-      entries.push_back(read_entry(TableReader(file_, *table, fmt::format("{} #{}", header, i + 1))));
-    }
-    return entries;
-  }
-
-  static SceneSphere read_sphere(const TableReader& sphere) {
+  static SceneSphere read_sphere(const TomlTableReader& sphere) {
     sphere.allow_only(sphere_keys);
     SceneSphere entry;
     entry.where = sphere.where();
-    entry.center = sphere.required_point("center");
+    entry.center = required_point(sphere, "center");
     entry.radius = sphere.required_number("radius", "a number > 0");
     if (!(entry.radius > 0.0)) {
       sphere.fail_at_key("radius", fmt::format("a sphere's radius must be greater than 0, found {}",
                                                entry.radius));
     }
-    entry.color = sphere.optional_color("color", entry.color);
+    entry.color = optional_color(sphere, "color", entry.color);
     return entry;
   }
 
-  static ScenePlane read_plane(const TableReader& plane) {
+  static ScenePlane read_plane(const TomlTableReader& plane) {
     plane.allow_only(plane_keys);
     ScenePlane entry;
     entry.where = plane.where();
@@ -478,32 +246,33 @@ class SceneReader {
       }
     } else {
       entry.form = ScenePlane::Form::normal_and_point;
-      entry.normal = plane.required_vector("normal");
-      entry.point = plane.required_point("point");
+      entry.normal = required_vector(plane, "normal");
+      entry.point = required_point(plane, "point");
       if (is_zero(entry.normal)) {
         plane.fail_at_key("normal", "a plane's normal must not be the zero vector (a degenerate "
                                     "plane, slide 10)");
       }
     }
-    entry.color = plane.optional_color("color", entry.color);
+    entry.color = optional_color(plane, "color", entry.color);
     return entry;
   }
 
   std::string file_;
-  TableReader root_;
+  TomlTableReader root_;
 };
 
 }  // namespace
 
 Scene load_scene_from_string(std::string_view text, const std::string& name) {
-  toml::table document;
   try {
-    document = toml::parse(text, name);
-  } catch (const toml::parse_error& error) {
-    throw SceneError(name, location_of(error.source()),
-                     fmt::format("not valid TOML: {}", error.description()));
+    const toml::table document = parse_toml(text, name);
+    return SceneReader(name, document).read();
+  } catch (const SceneError&) {
+    throw;
+  } catch (const ConfigError& error) {
+    // The shared reader's errors become the scene loader's own kind, word for word.
+    throw SceneError(error.file(), error.where(), error.problem());
   }
-  return SceneReader(name, document).read();
 }
 
 Scene load_scene(const std::filesystem::path& path) {

@@ -17,11 +17,15 @@ namespace {
 
 const std::vector<std::string> assignments = {"a1-vectors", "a2-rays-planes", "a3-spheres"};
 
+/// The scene files in \p folder: its *.toml files but the hidden list, hidden.toml (a manifest,
+/// see autograder/include/raylab/manifest.h, not a scene).
 std::vector<fs::path> scenes_in(const fs::path& folder) {
   std::vector<fs::path> scenes;
   if (fs::is_directory(folder)) {
     for (const auto& entry : fs::directory_iterator(folder)) {
-      if (entry.path().extension() == ".toml") scenes.push_back(entry.path());
+      if (entry.path().extension() == ".toml" && entry.path().filename() != "hidden.toml") {
+        scenes.push_back(entry.path());
+      }
     }
   }
   std::sort(scenes.begin(), scenes.end());

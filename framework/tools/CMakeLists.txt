@@ -5,20 +5,26 @@
 # raylab-render-student  (solution flavour only) the same command over the stubs, for the tests
 #                        that prove a stub is reported as exit 3 and never as a crash
 
-add_executable(raylab-render raylab_render.cpp)
-raylab_target_defaults(raylab-render)
-target_link_libraries(raylab-render PRIVATE raylab::renderer raylab::units CLI11::CLI11 fmt::fmt)
+# raylab_render_executable(<target> <units library> <flavour name>)
+function(raylab_render_executable target units flavour)
+  add_executable(${target} raylab_render.cpp)
+  raylab_target_defaults(${target})
+  target_link_libraries(${target} PRIVATE raylab::renderer ${units} CLI11::CLI11 fmt::fmt)
+  target_compile_definitions(${target} PRIVATE
+    RAYLAB_VERSION="${PROJECT_VERSION}"
+    RAYLAB_UNITS_FLAVOR="${flavour}"
+    RAYLAB_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
+endfunction()
+
+raylab_render_executable(raylab-render raylab::units ${RAYLAB_FLAVOR})
 
 if(RAYLAB_FLAVOR STREQUAL "solution")
-  add_executable(raylab-render-student raylab_render.cpp)
-  raylab_target_defaults(raylab-render-student)
-  target_link_libraries(raylab-render-student
-    PRIVATE raylab::renderer raylab_units_student CLI11::CLI11 fmt::fmt)
+  raylab_render_executable(raylab-render-student raylab_units_student student)
 endif()
 
 # The renderer's tests need working units, so they are built against the solutions only (in the
 # student preset raylab::units are the student's own, possibly unfinished, code).
-if(RAYLAB_BUILD_TESTS AND RAYLAB_FLAVOR STREQUAL "solution")
+if(RAYLAB_DEVELOPER_TESTS AND RAYLAB_FLAVOR STREQUAL "solution")
   raylab_add_test(renderer_tests
     SOURCES
       ../src/camera_test.cpp
@@ -47,10 +53,8 @@ if(RAYLAB_BUILD_TESTS AND RAYLAB_FLAVOR STREQUAL "solution")
     else()
       raylab_units_mix(raylab_units_stub_${variant} STUBS a3-spheres/sphere.cpp)
     endif()
-    add_executable(raylab-render-stub-${variant} raylab_render.cpp)
-    raylab_target_defaults(raylab-render-stub-${variant})
-    target_link_libraries(raylab-render-stub-${variant}
-      PRIVATE raylab::renderer raylab_units_stub_${variant} CLI11::CLI11 fmt::fmt)
+    raylab_render_executable(raylab-render-stub-${variant} raylab_units_stub_${variant}
+                             "solution except ${variant}")
     add_dependencies(renderer_tests raylab-render-stub-${variant})
   endforeach()
   target_compile_definitions(renderer_tests PRIVATE

@@ -115,6 +115,11 @@ int main(int argc, char** argv) {
       "function you have not written yet (the message names it, its file and its slides; no\n"
       "image is written). The image is written whole or not at all."};
   app.name("raylab-render");
+  // Which units this binary links and what compiled it: `raylab refs` records this beside the
+  // reference images, and refuses a renderer whose units are not the solutions.
+  app.set_version_flag("--version", std::string("raylab-render ") + RAYLAB_VERSION +
+                                         ", units: " + RAYLAB_UNITS_FLAVOR + ", compiler: " +
+                                         RAYLAB_COMPILER);
 
   Arguments args;
   app.add_option("SCENE", args.scene, "the scene file to render (.toml; see the docs' 'Scene files')")
@@ -137,6 +142,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

@@ -4,12 +4,12 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "raylab/color.h"
+#include "raylab/config_error.h"
 #include "raylab/point.h"
 #include "raylab/vector.h"
 
@@ -139,12 +139,6 @@ struct DepthRange {
   double far_distance = 1.0;   ///< distance shown black, and everything beyond it
 };
 
-/// Where in the scene file something was written, for messages and traces.
-struct SourceLocation {
-  int line = 0;    ///< 1-based line; 0 when unknown
-  int column = 0;  ///< 1-based column; 0 when unknown
-};
-
 /// One `[[spheres]]` entry, checked (radius > 0, finite centre).
 struct SceneSphere {
   Point center;                       ///< C
@@ -186,31 +180,12 @@ struct Scene {
 /**
  * \brief A scene file is malformed or asks for something impossible.
  *
- * `what()` reads `FILE:LINE:COLUMN: PROBLEM`, the form compilers use, so editors jump to it.
+ * `what()` reads `FILE:LINE:COLUMN: PROBLEM`, the form compilers use, so editors jump to it
+ * (see \ref ConfigError, which it is, for the constructor and the accessors).
  */
-class SceneError : public std::runtime_error {
+class SceneError : public ConfigError {
  public:
-  /**
-   * \param file
-   *     the scene's name, as given to the loader.
-   * \param where
-   *     the line and column of the offending text.
-   * \param problem
-   *     what is wrong and what was expected, as a sentence.
-   */
-  SceneError(std::string file, SourceLocation where, std::string problem);
-
-  /// The scene's name.
-  const std::string& file() const { return file_; }
-  /// Where in the file the problem is.
-  SourceLocation where() const { return where_; }
-  /// What is wrong, without the location.
-  const std::string& problem() const { return problem_; }
-
- private:
-  std::string file_;
-  SourceLocation where_;
-  std::string problem_;
+  using ConfigError::ConfigError;
 };
 
 /// The largest scene file the loader reads: 1 MiB (scenes are a few hundred bytes).
