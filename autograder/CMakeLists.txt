@@ -48,6 +48,7 @@ if(RAYLAB_DEVELOPER_TESTS)
     LIBS raylab::framework
     LABELS cli)
   target_compile_definitions(cli_tests PRIVATE RAYLAB_CLI="$<TARGET_FILE:raylab>")
+  target_include_directories(cli_tests PRIVATE src)  # test_images.h
   add_dependencies(cli_tests raylab)
 endif()
 

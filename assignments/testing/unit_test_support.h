@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -15,6 +16,16 @@
 #include "raylab/vector.h"
 
 namespace raylab::testing {
+
+/// +∞, for rays and intervals that never end.
+inline constexpr double infinity = std::numeric_limits<double>::infinity();
+/// A quiet NaN, for the inputs that must never produce a hit.
+inline constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
+
+/// Relative tolerance for a result of a few inexact roundings (a division by an inexact number,
+/// a square root of an inexact value): each rounding is at most 1.1e-16 relative, so 1e-14
+/// leaves a wide margin and still rejects any wrong formula.
+inline constexpr double rounding = 1e-14;
 
 /// "(x, y, z)" with enough digits that two different doubles never print alike.
 inline std::string describe_components(double x, double y, double z) {

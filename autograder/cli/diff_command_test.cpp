@@ -13,42 +13,20 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_test_support.h"
+#include "test_images.h"
 
 namespace fs = std::filesystem;
+using raylab::test::Levels;
+using raylab::test::make_image;
 using raylab::test::run_raylab;
 
 namespace {
 
-/// A colour in levels of 255.
-using Levels = std::array<double, 3>;
-
 /// The side of the test images.
 constexpr int side = 64;
 
-/// An image of \p width × \p height whose pixel (x, y) is \p colour(x, y), in \p format.
-OIIO::ImageBuf make_image(int width, int height, const std::function<Levels(int, int)>& colour,
-                          OIIO::TypeDesc format = OIIO::TypeDesc::UINT8) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, format));
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const Levels value = colour(x, y);
-      const std::array<float, 3> sample{static_cast<float>(value[0] / 255.0),
-                                        static_cast<float>(value[1] / 255.0),
-                                        static_cast<float>(value[2] / 255.0)};
-      image.setpixel(x, y, sample.data(), 3);
-    }
-  }
-  return image;
-}
-
-/// No flip, flop or red/blue swap leaves this unchanged: red grows downwards, blue to the right,
-/// a bright box in the upper left.
-Levels picture(int x, int y) {
-  if (x >= 8 && x < 24 && y >= 6 && y < 18) {
-    return Levels{250.0, 250.0, 120.0};
-  }
-  return Levels{20.0 + 3.0 * y, 90.0, 20.0 + 3.0 * x};
-}
+/// The test picture (see test_images.h).
+Levels picture(int x, int y) { return raylab::test::asymmetric(x, y); }
 
 /// The picture with a 20 × 20 box of the wrong colour at (36, 36).
 Levels picture_with_wrong_box(int x, int y) {

@@ -15,6 +15,8 @@
 #include <OpenImageIO/imagebuf.h>
 #include <catch2/catch.hpp>
 
+#include "test_images.h"
+
 #include "raylab/image_error.h"
 
 namespace fs = std::filesystem;
@@ -23,30 +25,14 @@ using raylab::DiffFailureKind;
 using raylab::DiffHint;
 using raylab::DiffNames;
 using raylab::DiffReport;
+using raylab::test::asymmetric;
+using raylab::test::Levels;
+using raylab::test::make_image;
 
 namespace {
 
-/// A colour in levels of 255 (fractions allowed, for antialiased edges).
-using Levels = std::array<double, 3>;
-
 /// The side of most test images: 64 × 64 = 4096 pixels, so the 0.1% limit is 4 pixels.
 constexpr int side = 64;
-
-/// An 8-bit RGB buffer (what a PNG or PPM reads as) whose pixel (x, y) is \p colour(x, y),
-/// rounded to the nearest level.
-OIIO::ImageBuf make_image(int width, int height, const std::function<Levels(int, int)>& colour) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8));
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const Levels value = colour(x, y);
-      const std::array<float, 3> sample{static_cast<float>(value[0] / 255.0),
-                                        static_cast<float>(value[1] / 255.0),
-                                        static_cast<float>(value[2] / 255.0)};
-      image.setpixel(x, y, sample.data(), 3);
-    }
-  }
-  return image;
-}
 
 /// A float RGB buffer filled with \p value (0..1 scale).
 OIIO::ImageBuf make_float_image(int width, int height, float value) {
@@ -77,16 +63,6 @@ OIIO::ImageBuf box_image(double left, double top, double size = 20.0) {
     return Levels{background + c * (box - background), background + c * (box - background) * 0.8,
                   background + c * (box - background) * 0.5};
   });
-}
-
-/// A picture that no flip, flop or red/blue swap leaves unchanged: red grows downwards, blue to
-/// the right, and a bright box sits in the upper left.
-Levels asymmetric(int x, int y) {
-  const bool in_box = x >= 8 && x < 24 && y >= 6 && y < 18;
-  if (in_box) {
-    return Levels{250.0, 250.0, 120.0};
-  }
-  return Levels{20.0 + 3.0 * y, 90.0, 20.0 + 3.0 * x};
 }
 
 OIIO::ImageBuf asymmetric_image() { return make_image(side, side, asymmetric); }

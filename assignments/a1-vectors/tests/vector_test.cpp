@@ -14,20 +14,11 @@
 
 using Catch::Matchers::WithinRel;
 using raylab::Vector;
+using raylab::testing::infinity;
+using raylab::testing::not_a_number;
+using raylab::testing::rounding;
 using raylab::testing::vector_near;
 
-namespace {
-
-// Relative tolerance for results that went through a square root or a division: each double
-// operation is off by at most half a unit in the last place (2^-53 ≈ 1.1e-16, relative), a
-// length or a normalize does fewer than ten of them, and std::hypot's scaling adds a few more.
-// 1e-14 (about 90 units in the last place) is well above that and far below the error of any
-// wrong formula, which is of the size of the result itself.
-constexpr double rounding = 1e-14;
-
-constexpr double infinity = std::numeric_limits<double>::infinity();
-
-}  // namespace
 
 TEST_CASE("Adding and subtracting vectors works component by component", "[a1][vector]") {
   const Vector a{1, 2, 3};

@@ -23,16 +23,12 @@ using raylab::Plane;
 using raylab::Point;
 using raylab::Ray;
 using raylab::Vector;
+using raylab::testing::infinity;
+using raylab::testing::not_a_number;
+using raylab::testing::rounding;
 using raylab::testing::vector_near;
 
 namespace {
-
-constexpr double infinity = std::numeric_limits<double>::infinity();
-constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
-
-// Relative tolerance for a t that divides by an inexact number such as 1e-9: a handful of
-// roundings of 1.1e-16 each; 1e-14 leaves a wide margin and still rejects any wrong formula.
-constexpr double rounding = 1e-14;
 
 /// The plane z = 2 with unit normal (0, 0, 1): 0x + 0y + 1z − 2 = 0. A function, not a global
 /// constant: a global would be built before main and, with a stub constructor, throw there.

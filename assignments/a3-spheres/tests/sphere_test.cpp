@@ -24,17 +24,12 @@ using raylab::Point;
 using raylab::Ray;
 using raylab::Sphere;
 using raylab::Vector;
+using raylab::testing::infinity;
+using raylab::testing::not_a_number;
+using raylab::testing::rounding;
 using raylab::testing::vector_near;
 
 namespace {
-
-constexpr double infinity = std::numeric_limits<double>::infinity();
-constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
-
-// Relative tolerance for results with a few inexact roundings (a division by an inexact number,
-// a square root of an inexact discriminant that is not small against b²): each rounding is at
-// most 1.1e-16 relative; 1e-14 leaves a wide margin and still rejects any wrong formula.
-constexpr double rounding = 1e-14;
 
 /// The unit sphere around the origin.
 Sphere unit_sphere() { return Sphere{Point{0, 0, 0}, 1.0}; }
