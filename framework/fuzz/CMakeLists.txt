@@ -1,4 +1,4 @@
-# The libFuzzer target for the PPM reader, and a bounded fuzz run registered with ctest.
+# The libFuzzer targets (the PPM reader, the scene loader), and bounded fuzz runs with ctest.
 #
 #   ppm_fuzz          read_ppm on every input, checking its invariants (see ppm_fuzz.cpp)
 #   fuzz.ppm_reader   ctest, LABELS fuzz: RAYLAB_FUZZ_SECONDS of fuzzing with a fixed seed on a
@@ -50,5 +50,28 @@ add_test(NAME fuzz.ppm_reader
 # libFuzzer stops itself after RAYLAB_FUZZ_SECONDS; the margin covers start-up and the copy.
 math(EXPR raylab_fuzz_timeout "${RAYLAB_FUZZ_SECONDS} + 120")
 set_tests_properties(fuzz.ppm_reader PROPERTIES
+  LABELS fuzz
+  TIMEOUT ${raylab_fuzz_timeout})
+
+# The scene loader (TOML through toml++, then raylab's checks), with the same flags and run.
+add_executable(scene_fuzz
+  scene_fuzz.cpp
+  ${framework_dir}/src/scene.cpp
+  ${framework_dir}/src/toml_reader.cpp
+  ${framework_dir}/src/config_error.cpp
+  ${framework_dir}/src/file_io.cpp)
+raylab_target_defaults(scene_fuzz)
+target_include_directories(scene_fuzz PRIVATE "${framework_dir}/include")
+target_link_libraries(scene_fuzz PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
+target_compile_options(scene_fuzz PRIVATE ${raylab_fuzz_flags})
+target_link_options(scene_fuzz PRIVATE ${raylab_fuzz_flags})
+add_test(NAME fuzz.scene_loader
+  COMMAND ${CMAKE_COMMAND}
+    -DFUZZER=$<TARGET_FILE:scene_fuzz>
+    -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/scene_corpus
+    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scene_loader_run
+    -DSECONDS=${RAYLAB_FUZZ_SECONDS}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+set_tests_properties(fuzz.scene_loader PROPERTIES
   LABELS fuzz
   TIMEOUT ${raylab_fuzz_timeout})

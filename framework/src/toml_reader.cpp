@@ -94,7 +94,9 @@ TomlTableReader::TomlTableReader(std::string file, const toml::table& table, std
     : file_(std::move(file)), table_(table), context_(std::move(context)) {}
 
 void TomlTableReader::allow_only(std::initializer_list<const char*> known) const {
-  for (auto&& [key, node] : table_) {
+  for (auto&& entry : table_) {
+    // (Not a structured binding: clang 14, the fuzzers' compiler, cannot capture one in a lambda.)
+    const toml::key& key = entry.first;
     const bool is_known =
         std::any_of(known.begin(), known.end(), [&](const char* k) { return key.str() == k; });
     if (is_known) continue;
