@@ -1,9 +1,10 @@
 # The libFuzzer targets (the PPM reader, the scene loader), and bounded fuzz runs with ctest.
 #
-#   ppm_fuzz          read_ppm on every input, checking its invariants (see ppm_fuzz.cpp)
-#   fuzz.ppm_reader   ctest, LABELS fuzz: RAYLAB_FUZZ_SECONDS of fuzzing with a fixed seed on a
-#                     scratch copy of corpus/; fails when the fuzzer finds a crash, whose input it
-#                     leaves in the scratch folder (copy it to regressions/, named by what it hit)
+#   ppm_fuzz / fuzz.ppm_reader       the PPM reader, seeded from corpus/
+#   scene_fuzz / fuzz.scene_loader   the scene loader, seeded from scene_corpus/
+#   Each ctest (LABELS fuzz) fuzzes for RAYLAB_FUZZ_SECONDS with a fixed seed on a scratch copy
+#   of its corpus and fails when the fuzzer finds a crash, whose input it leaves in the scratch
+#   folder (copy it to regressions/, named by what it hit).
 #
 # Needs clang (libFuzzer ships with it: Debian's clang-14 and libclang-rt-14-dev). Configure with
 #   CXX=clang++-14 cmake -S . -B build/fuzz -DRAYLAB_FUZZ=ON
@@ -24,54 +25,54 @@ set(raylab_fuzz_flags
   -fno-sanitize-recover=all
   -fno-omit-frame-pointer)
 
-# The framework sources the reader needs, compiled with the fuzzer's flags (the framework library
-# itself links OpenImageIO, which the PPM code does not use and the fuzzer does not want).
+# raylab_add_fuzzer(<target> TEST <ctest name> SOURCES <file>... CORPUS <folder>
+#                   [DICTIONARY <file>] [LIBS <target>...])
+#   A libFuzzer binary built from the given sources (framework sources are compiled in directly
+#   with the fuzzer's flags: the framework library links OpenImageIO, which no parser needs and
+#   the fuzzer does not want), and a ctest that runs it for RAYLAB_FUZZ_SECONDS with a fixed
+#   seed on a scratch copy of CORPUS (run_fuzzer.cmake), failing when it finds a crash.
 set(framework_dir "${PROJECT_SOURCE_DIR}/framework")
-add_executable(ppm_fuzz
-  ppm_fuzz.cpp
-  ${framework_dir}/src/ppm.cpp
-  ${framework_dir}/src/file_io.cpp
-  ${framework_dir}/src/image.cpp
-  ${framework_dir}/src/pixel.cpp)
-raylab_target_defaults(ppm_fuzz)
-target_include_directories(ppm_fuzz PRIVATE "${framework_dir}/include")
-target_compile_options(ppm_fuzz PRIVATE ${raylab_fuzz_flags})
-target_link_options(ppm_fuzz PRIVATE ${raylab_fuzz_flags})
-
-# The ctest run (the top-level CMakeLists.txt enables testing when RAYLAB_FUZZ is on).
-add_test(NAME fuzz.ppm_reader
-  COMMAND ${CMAKE_COMMAND}
-    -DFUZZER=$<TARGET_FILE:ppm_fuzz>
-    -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus
-    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/ppm_reader_run
-    -DDICTIONARY=${CMAKE_CURRENT_SOURCE_DIR}/ppm.dict
-    -DSECONDS=${RAYLAB_FUZZ_SECONDS}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 # libFuzzer stops itself after RAYLAB_FUZZ_SECONDS; the margin covers start-up and the copy.
 math(EXPR raylab_fuzz_timeout "${RAYLAB_FUZZ_SECONDS} + 120")
-set_tests_properties(fuzz.ppm_reader PROPERTIES
-  LABELS fuzz
-  TIMEOUT ${raylab_fuzz_timeout})
+function(raylab_add_fuzzer target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TEST;CORPUS;DICTIONARY" "SOURCES;LIBS")
+  add_executable(${target} ${arg_SOURCES})
+  raylab_target_defaults(${target})
+  target_include_directories(${target} PRIVATE "${framework_dir}/include")
+  target_link_libraries(${target} PRIVATE ${arg_LIBS})
+  target_compile_options(${target} PRIVATE ${raylab_fuzz_flags})
+  target_link_options(${target} PRIVATE ${raylab_fuzz_flags})
+  set(dictionary "")
+  if(arg_DICTIONARY)
+    set(dictionary "-DDICTIONARY=${arg_DICTIONARY}")
+  endif()
+  add_test(NAME ${arg_TEST}
+    COMMAND ${CMAKE_COMMAND}
+      -DFUZZER=$<TARGET_FILE:${target}>
+      -DCORPUS=${arg_CORPUS}
+      -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/${target}_run
+      ${dictionary}
+      -DSECONDS=${RAYLAB_FUZZ_SECONDS}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+  set_tests_properties(${arg_TEST} PROPERTIES LABELS fuzz TIMEOUT ${raylab_fuzz_timeout})
+endfunction()
 
-# The scene loader (TOML through toml++, then raylab's checks), with the same flags and run.
-add_executable(scene_fuzz
-  scene_fuzz.cpp
-  ${framework_dir}/src/scene.cpp
-  ${framework_dir}/src/toml_reader.cpp
-  ${framework_dir}/src/config_error.cpp
-  ${framework_dir}/src/file_io.cpp)
-raylab_target_defaults(scene_fuzz)
-target_include_directories(scene_fuzz PRIVATE "${framework_dir}/include")
-target_link_libraries(scene_fuzz PRIVATE tomlplusplus::tomlplusplus fmt::fmt)
-target_compile_options(scene_fuzz PRIVATE ${raylab_fuzz_flags})
-target_link_options(scene_fuzz PRIVATE ${raylab_fuzz_flags})
-add_test(NAME fuzz.scene_loader
-  COMMAND ${CMAKE_COMMAND}
-    -DFUZZER=$<TARGET_FILE:scene_fuzz>
-    -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/scene_corpus
-    -DSCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scene_loader_run
-    -DSECONDS=${RAYLAB_FUZZ_SECONDS}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
-set_tests_properties(fuzz.scene_loader PROPERTIES
-  LABELS fuzz
-  TIMEOUT ${raylab_fuzz_timeout})
+# The PPM reader: read_ppm on every input, checking its invariants (see ppm_fuzz.cpp).
+raylab_add_fuzzer(ppm_fuzz TEST fuzz.ppm_reader
+  SOURCES ppm_fuzz.cpp
+    ${framework_dir}/src/ppm.cpp
+    ${framework_dir}/src/file_io.cpp
+    ${framework_dir}/src/image.cpp
+    ${framework_dir}/src/pixel.cpp
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/corpus
+  DICTIONARY ${CMAKE_CURRENT_SOURCE_DIR}/ppm.dict)
+
+# The scene loader: TOML through toml++, then raylab's checks (see scene_fuzz.cpp).
+raylab_add_fuzzer(scene_fuzz TEST fuzz.scene_loader
+  SOURCES scene_fuzz.cpp
+    ${framework_dir}/src/scene.cpp
+    ${framework_dir}/src/toml_reader.cpp
+    ${framework_dir}/src/config_error.cpp
+    ${framework_dir}/src/file_io.cpp
+  CORPUS ${CMAKE_CURRENT_SOURCE_DIR}/scene_corpus
+  LIBS tomlplusplus::tomlplusplus fmt::fmt)
